@@ -387,13 +387,15 @@ def memory(name: str, value: object, estimate: float, fix: str) -> None:
 # --------------------------------------------------------------------------------------------------
 # Immutability
 def _is_frozen(array: np.ndarray) -> bool:
-    """True for an array that can never be written: a view of an immutable bytes buffer."""
-    base = array
+    """True for an array that can never be written: a view of an immutable bytes buffer.
+
+    (Every array between it and the buffer is read-only then: numpy refuses to make a view of a
+    read-only buffer writeable, so only the array's own flag is read.)
+    """
+    base = array.base
     while isinstance(base, np.ndarray):
-        if base.flags.writeable:
-            return False
         base = base.base
-    return type(base) is bytes or isinstance(base, bytes)
+    return isinstance(base, bytes) and not array.flags.writeable
 
 
 def _frozen_array(values) -> np.ndarray:

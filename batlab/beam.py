@@ -387,13 +387,13 @@ def _stacked_profile_sections(profile_z: np.ndarray, outer: np.ndarray, inner: n
     if sampling == "upper-face":  # the paper's A_i: the face above slice i (the barrel end for the last)
         sections = np.stack(_area_and_moment(outer, inner, *_local(profile_z, edges[1:])))
         return sections[:, :-1], (density * (edges[1] - edges[0])) * sections
-    intervals, nodes, half, starts = _quadrature_layout(profile_z, edges)
-    squares = _squares(outer, intervals, nodes)  # R^2 and R^4, shape (2, 8, pieces)
+    intervals, powers, weights, starts = _quadrature_layout(profile_z, edges)
+    squares = _squares(outer, intervals, powers)  # R^2 and R^4, shape (2, 8, pieces)
     if inner is not None:
-        squares -= _squares(inner, intervals, nodes)
-    sums = _WEIGHTS_AFTER_FIRST @ squares  # sum_g w_g R_g^2 and R_g^4, shape (2, pieces)
-    sums *= np.multiply.outer(density * _AREA_FACTORS, half)  # rho pi R^2 and rho pi R^4/4, weighted
+        squares -= _squares(inner, intervals, powers)
+    sums = np.einsum("gp,sgp->sp", weights, squares)  # each piece's integrals of R^2 and R^4
     slices = np.add.reduceat(sums, starts, axis=1)
+    slices *= (density * _AREA_FACTORS)[:, None]  # of rho pi R^2 and rho pi R^4/4
     return _AREA_FACTORS[:, None] * squares[:, 0, starts[1:]], slices  # faces: their pieces' ends
 
 
@@ -420,8 +420,10 @@ def _cached_layout(n: int, profile: bytes):
 
 def _layout_of(profile_z: np.ndarray, edges: np.ndarray):
     """The pieces of the slices between ``edges`` split at the profile's knots: each piece's
-    profile interval, the offsets (m) into it of its lower end (row 0) and of its 7 Gauss nodes
-    (rows 1-7), its half-length (m), and the first piece of each slice."""
+    profile interval, the powers t^3, t^2, t, 1 (shape (4, 8, pieces)) of the offsets t (m) into it
+    of its lower end (row 0 of axis 1) and of its 7 Gauss nodes (rows 1-7), the quadrature weights
+    of those 8 points (m: the Gauss weights times the piece's half-length; 0 for its lower end),
+    shape (8, pieces), and the first piece of each slice."""
     interior = profile_z[1:-1]
     knots = interior  # the knots strictly between the ends, when the ends are the profile's
     if not (profile_z[0] == edges[0] and profile_z[-1] == edges[-1]):
@@ -438,7 +440,13 @@ def _layout_of(profile_z: np.ndarray, edges: np.ndarray):
     np.subtract(left, profile_z[intervals], out=nodes[0])
     np.multiply(_NODES_FROM_LOWER_END, half, out=nodes[1:])
     nodes[1:] += nodes[0]
-    return intervals, nodes, half, points.searchsorted(edges[:-1])
+    powers = np.empty((4,) + nodes.shape)  # for a PPoly's coefficients c[0..3] of t^3 ... t^0
+    powers[3] = 1.0
+    powers[2] = nodes
+    np.multiply(nodes, nodes, out=powers[1])
+    np.multiply(powers[1], nodes, out=powers[0])
+    weights = np.multiply.outer(_WEIGHTS_AFTER_FIRST, half)
+    return intervals, powers, weights, points.searchsorted(edges[:-1])
 
 
 #: A = pi R^2 and A R^2/4 = pi R^4/4 from R^2 and R^4 (for a hollow section, of the differences).
@@ -451,10 +459,11 @@ _NODES_FROM_LOWER_END = (1.0 + _GAUSS_NODES)[:, None]
 _WEIGHTS_AFTER_FIRST = np.concatenate([[0.0], _GAUSS_WEIGHTS])
 
 
-def _squares(coefficients: np.ndarray, intervals: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    """R^2 and R^4 of a PCHIP radius (PPoly ``coefficients``) at ``offsets`` (m, shape (m, pieces))
-    into the profile ``intervals`` of the pieces, stacked: shape (2, m, pieces)."""
-    radius = _cubic(coefficients, intervals, offsets)
+def _squares(coefficients: np.ndarray, intervals: np.ndarray, powers: np.ndarray) -> np.ndarray:
+    """R^2 and R^4 of a PCHIP radius (PPoly ``coefficients``) at the offsets t into the profile
+    ``intervals`` of the pieces whose powers ``powers`` = (t^3, t^2, t, 1) :func:`_layout_of` gives
+    (shape (4, m, pieces)), stacked: shape (2, m, pieces)."""
+    radius = np.einsum("kgp,kp->gp", powers, np.take(coefficients, intervals, axis=1))
     squares = np.empty((2,) + radius.shape)
     np.multiply(radius, radius, out=squares[0])
     np.multiply(squares[0], squares[0], out=squares[1])

@@ -30,6 +30,7 @@ slices.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 from collections.abc import Callable, Mapping
@@ -204,6 +205,26 @@ class Bat:
         return cls(profile_z=z, outer_radius=radius, inner_radius=inner, density=density,
                    youngs_modulus=youngs_modulus, shear_modulus=shear_modulus,
                    shear_coefficient=shear_coefficient, name=name)
+
+    @classmethod
+    def _of_checked_solid_profile(cls, z: np.ndarray, radius: np.ndarray, coefficients: np.ndarray, *,
+                                  density: float, youngs_modulus: float, shear_modulus: float,
+                                  shear_coefficient: float, name: str) -> Bat:
+        """:meth:`from_profile` of a solid bat without its checks, for batlab's own hot paths (an
+        optimiser's next shape) whose profile and material are valid by construction: ``z``
+        strictly increasing from 0, ``radius`` positive and finite, ``coefficients`` their PCHIP
+        (:func:`_pchip_coefficients`, computed once by the caller), the material positive floats
+        inside :data:`MATERIAL_RANGE`, kappa in (0, 1]. The same Bat as :meth:`from_profile`'s."""
+        profile_z, outer, inner = check.frozen_together(z, radius, np.zeros_like(radius))
+        bat = check.new_frozen(cls, profile_z=profile_z, outer_radius=outer, inner_radius=inner,
+                               density=float(density), youngs_modulus=float(youngs_modulus),
+                               shear_modulus=float(shear_modulus),
+                               shear_coefficient=float(shear_coefficient), name=name, point_masses=())
+        for field, value in (("_length", float(z[-1])),
+                             ("_outer", _Pchip.of(profile_z, check.frozen(coefficients))),
+                             ("_inner", _Pchip.of(profile_z, _zero_coefficients(z.size - 1), is_zero=True))):
+            object.__setattr__(bat, field, value)
+        return bat
 
     @classmethod
     def uniform(cls, *, length: float, radius: float, density: float, youngs_modulus: float,
@@ -669,6 +690,12 @@ class _Pchip(PPoly):
         interpolant = cls.construct_fast(coefficients, z)
         interpolant.coefficients, interpolant.is_zero = coefficients, is_zero
         return interpolant
+
+
+@functools.lru_cache(maxsize=8)
+def _zero_coefficients(intervals: int) -> np.ndarray:
+    """The PPoly coefficients of the zero radius on ``intervals`` intervals, frozen (shared)."""
+    return check.frozen(np.zeros((4, intervals)))
 
 
 def _pchip_coefficients(x: np.ndarray, y: np.ndarray) -> np.ndarray:

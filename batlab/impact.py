@@ -303,16 +303,18 @@ def _phi(order: int, x: np.ndarray) -> np.ndarray:
     x = np.asarray(x, dtype=complex)
     result = np.empty_like(x)
     small = np.abs(x) < _SERIES_RADIUS
-    xs = x[small]
-    series = np.full_like(xs, 1.0 / math.factorial(_SERIES_TERMS + order))
-    for n in range(_SERIES_TERMS - 1, -1, -1):
-        series = series * xs + 1.0 / math.factorial(n + order)
-    result[small] = series
-    xl = x[~small]
-    value = np.exp(xl)
-    for j in range(order):
-        value = (value - 1.0 / math.factorial(j)) / xl
-    result[~small] = value
+    if small.any():
+        xs = x[small]
+        series = np.full_like(xs, 1.0 / math.factorial(_SERIES_TERMS + order))
+        for n in range(_SERIES_TERMS - 1, -1, -1):
+            series = series * xs + 1.0 / math.factorial(n + order)
+        result[small] = series
+    if not small.all():
+        xl = x[~small]
+        value = np.exp(xl)
+        for j in range(order):
+            value = (value - 1.0 / math.factorial(j)) / xl
+        result[~small] = value
     return result
 
 

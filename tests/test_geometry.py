@@ -16,6 +16,7 @@ import pytest
 from scipy.integrate import quad
 
 import batlab as bl
+from batlab.geometry import _pchip_coefficients
 
 LENGTH = 0.864  # m
 ASH = {"density": 700.0, "youngs_modulus": 1.2e10, "shear_modulus": 8.8e8}  # kg/m^3, Pa, Pa
@@ -120,6 +121,30 @@ def test_arrays_are_read_only_copies_and_replace_revalidates():
     assert stiffer.mass == bat.mass and stiffer.youngs_modulus == 1.5e10
     with pytest.raises(ValueError, match=r"`youngs_modulus` must be positive"):
         dataclasses.replace(bat, youngs_modulus=-1.0)
+
+
+def test_the_unchecked_constructor_of_batlabs_hot_paths_builds_the_same_bat():
+    """Bat._of_checked_solid_profile (the designer's, for valid shapes) against Bat.from_profile:
+    the same arrays, interpolants, mass properties and slices, exactly (the same arithmetic), and as
+    immutable; dataclasses.replace of it still checks its argument."""
+    z, radius = bl.WoodBatShape().profile()
+    checked = bl.Bat.from_profile(z, radius, **ASH, name="shape")
+    fast = bl.Bat._of_checked_solid_profile(z, radius, _pchip_coefficients(z, radius), **ASH,
+                                            shear_coefficient=1.0, name="shape")
+    for field in dataclasses.fields(bl.Bat):
+        assert np.array_equal(getattr(fast, field.name), getattr(checked, field.name)), field.name
+    assert np.array_equal(fast._outer.coefficients, checked._outer.coefficients)
+    assert fast._inner.is_zero and not fast._inner.coefficients.any() and fast.length == checked.length
+    at = np.linspace(0.0, checked.length, 97)
+    assert np.array_equal(fast.radius(at), checked.radius(at))
+    assert (fast.mass, fast.center_of_mass, fast.moment_of_inertia()) == (
+        checked.mass, checked.center_of_mass, checked.moment_of_inertia())
+    assert np.array_equal(bl.slice_bat(fast, 75).stiffness.toarray(),
+                          bl.slice_bat(checked, 75).stiffness.toarray())
+    with pytest.raises(ValueError, match="read-only"):
+        fast.outer_radius[0] = 0.05
+    with pytest.raises(ValueError, match=r"`youngs_modulus` must be positive"):
+        dataclasses.replace(fast, youngs_modulus=-1.0)
 
 
 # ----------------------------------------------------------------------------------------------------

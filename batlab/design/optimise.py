@@ -342,7 +342,8 @@ def _checked_bat(shape: WoodBatShape, settings: _Settings, *, build: bool = True
     """
     budget = settings.budget
     z, radius = shape.profile()
-    volume, centre, inertia = _mass_properties(z, _pchip_coefficients(z, radius), 1.0)
+    coefficients = _pchip_coefficients(z, radius)
+    volume, centre, inertia = _mass_properties(z, coefficients, 1.0)
     density = budget.mass / volume  # the mass fixes the density
     properties = (density * volume, centre, density * inertia)
     diameter = 2.0 * float(np.max(radius))
@@ -361,9 +362,11 @@ def _checked_bat(shape: WoodBatShape, settings: _Settings, *, build: bool = True
         if excess > 0.0:
             violations.append(f"{what} {value:.6g} {unit_name} outside [{low:.6g}, {high:.6g}]")
             amount += excess
-    bat = None if amount > 0.0 and not build else Bat.from_profile(
-        z, radius, density=density, youngs_modulus=settings.youngs_modulus,
-        shear_modulus=settings.shear_modulus, name=settings.name)
+    # (the shape's profile is valid by construction, the density positive and the moduli checked
+    # by _settings: the bat is built without Bat.from_profile's checks, from the PCHIP just made)
+    bat = None if amount > 0.0 and not build else Bat._of_checked_solid_profile(
+        z, radius, coefficients, density=density, youngs_modulus=settings.youngs_modulus,
+        shear_modulus=settings.shear_modulus, shear_coefficient=1.0, name=settings.name)
     return bat, properties, violations, amount
 
 
