@@ -459,16 +459,21 @@ def _fresh(value):
 def frozen_together(*arrays: np.ndarray) -> tuple[np.ndarray, ...]:
     """:func:`frozen` of each of ``arrays`` (ndarrays of one numeric dtype), in one copy: views of one
     immutable ``bytes`` buffer, each of its array's shape (for a constructor freezing many arrays)."""
-    flat = np.concatenate([array.reshape(-1) for array in arrays])
-    if flat.dtype == object:
+    dtype = np.result_type(*arrays)
+    if dtype == object:
         raise TypeError("an array field must hold numbers; got an object array")
-    buffer = np.frombuffer(flat.tobytes(), dtype=flat.dtype)
+    sizes = [array.size for array in arrays]
+    flat = np.empty(sum(sizes), dtype=dtype)  # filled in place: cheaper than np.concatenate
+    start = 0
+    for array, size in zip(arrays, sizes):
+        flat[start:start + size] = array.reshape(-1)
+        start += size
+    buffer = np.frombuffer(flat.tobytes(), dtype=dtype)
     views, start = [], 0
-    for array in arrays:
-        stop = start + array.size
-        view = buffer[start:stop]
+    for array, size in zip(arrays, sizes):
+        view = buffer[start:start + size]
         views.append(view if array.ndim == 1 else view.reshape(array.shape))
-        start = stop
+        start += size
     return tuple(views)
 
 
