@@ -220,10 +220,10 @@ class Bat:
                                density=float(density), youngs_modulus=float(youngs_modulus),
                                shear_modulus=float(shear_modulus),
                                shear_coefficient=float(shear_coefficient), name=name, point_masses=())
-        for field, value in (("_length", float(z[-1])),
-                             ("_outer", _Pchip.of(profile_z, check.frozen(coefficients))),
-                             ("_inner", _Pchip.of(profile_z, _zero_coefficients(z.size - 1), is_zero=True))):
-            object.__setattr__(bat, field, value)
+        object.__setattr__(bat, "_length", float(z[-1]))
+        object.__setattr__(bat, "_outer", _Pchip.of(profile_z, check.frozen(coefficients)))
+        object.__setattr__(bat, "_inner", _Pchip.of(profile_z, _zero_coefficients(z.size - 1),
+                                                    is_zero=True))
         return bat
 
     @classmethod
