@@ -152,12 +152,18 @@ class Bat:
         if not isinstance(self.name, str):
             raise TypeError(f"`name` must be a str; got {type(self.name).__name__} {self.name!r}")
         check.bat_geometry(float(z[-1]), float(outer.max()), uniform=bool(np.ptp(outer) == 0.0))
-        object.__setattr__(self, "_length", float(z[-1]))  # read often: no array view each time
+        self._set_interpolants(z, _pchip_coefficients(z, outer),
+                               _pchip_coefficients(z, inner) if inner.any() else None)
         object.__setattr__(self, "point_masses", _checked_point_masses(self.point_masses, self._length))
-        object.__setattr__(self, "_outer", _Pchip.of(z, _pchip_coefficients(z, outer)))
-        # a solid bat's core: the zero constant (scipy's PCHIP through zeros, all coefficients 0)
-        object.__setattr__(self, "_inner", _Pchip.of(z, _pchip_coefficients(z, inner)) if inner.any()
-                           else _Pchip.of(z, np.zeros((4, z.size - 1)), is_zero=True))
+
+    def _set_interpolants(self, z: np.ndarray, outer: np.ndarray, inner: np.ndarray | None) -> None:
+        """Store the length and the PCHIP interpolants of the radii, from their PPoly coefficients
+        (``inner`` None: a solid bat, whose core is the zero constant, as scipy's PCHIP through
+        zeros)."""
+        object.__setattr__(self, "_length", float(z[-1]))  # read often: no array view each time
+        object.__setattr__(self, "_outer", _Pchip.of(z, outer))
+        object.__setattr__(self, "_inner", _Pchip.of(z, inner) if inner is not None
+                           else _Pchip.of(z, _zero_coefficients(z.size - 1), is_zero=True))
 
     # ----------------------------------------------------------------------------------------------
     @classmethod
@@ -220,10 +226,7 @@ class Bat:
                                density=float(density), youngs_modulus=float(youngs_modulus),
                                shear_modulus=float(shear_modulus),
                                shear_coefficient=float(shear_coefficient), name=name, point_masses=())
-        object.__setattr__(bat, "_length", float(z[-1]))
-        object.__setattr__(bat, "_outer", _Pchip.of(profile_z, check.frozen(coefficients)))
-        object.__setattr__(bat, "_inner", _Pchip.of(profile_z, _zero_coefficients(z.size - 1),
-                                                    is_zero=True))
+        bat._set_interpolants(profile_z, check.frozen(coefficients), None)
         return bat
 
     @classmethod
