@@ -663,11 +663,7 @@ class _StackedLU:
         """Solve each copy's system for its right-hand side ``vectors[k]`` (shape (m, n), one row per
         copy; a single row of shape (n,) serves every copy); rows normalised to unit 2-norm."""
         stacked = np.broadcast_to(vectors, (self.count, self.size)).ravel()
-        solution, info = lapack.dgbtrs(self.lu, _BANDWIDTH, _BANDWIDTH, stacked, self.pivots,
-                                       trans=1 if transpose else 0)
-        if info != 0:
-            raise ValueError(f"dgbtrs: argument {-info} is invalid")
-        solution = solution.reshape(self.count, self.size)
+        solution = _band_solve(self, stacked, 1 if transpose else 0).reshape(self.count, self.size)
         return solution / np.linalg.norm(solution, axis=1)[:, None]
 
 
@@ -862,17 +858,14 @@ def _ritz_basis(band: np.ndarray, subspace: int,
         estimates, basis = _symmetric_lowest(_symmetric_part(band), subspace, _shift(sliced),
                                              _scaled_rigid_modes(sliced))
         return _orthonormal(basis), estimates
-    coarse = slice_bat(sliced.bat, coarse_slices, scheme=sliced.scheme, sampling=sliced.sampling,
-                       support=sliced.support)
-    free = ~coarse.fixed
-    root_mass = np.sqrt(coarse.mass_diagonal[free])
-    estimates, vectors = _symmetric_lowest(
-        _symmetric_part(_scaled_band(coarse.stiffness, free, root_mass)), subspace, _shift(coarse),
-        _scaled_rigid_modes(coarse))
-    shapes = _embed(vectors / root_mass[:, None], free)  # y and phi of the coarse modes, interleaved
+    coarse = _Scaled(slice_bat(sliced.bat, coarse_slices, scheme=sliced.scheme,
+                               sampling=sliced.sampling, support=sliced.support))
+    estimates, vectors = _symmetric_lowest(_symmetric_part(coarse.band), subspace,
+                                           _shift(coarse.sliced), coarse.rigid)
+    shapes = _embed(vectors / coarse.root_mass[:, None], coarse.free)  # y, phi interleaved
     fine = np.empty((2 * sliced.n_slices, subspace))
     for row in (0, 1):  # y, then phi: linear in z between coarse centres (extrapolated at the ends)
-        fine[row::2] = _interpolate(coarse.z, shapes[row::2], sliced.z)
+        fine[row::2] = _interpolate(coarse.sliced.z, shapes[row::2], sliced.z)
     fine = fine[~sliced.fixed] * np.sqrt(sliced.mass_diagonal[~sliced.fixed])[:, None]
     return fine, estimates
 
@@ -940,7 +933,8 @@ def _middle_shift(estimates: np.ndarray, count: int) -> float:
 
 
 def _band_solve(factors: _StackedLU, block: np.ndarray, transpose: int) -> np.ndarray:
-    """(A - s I)^-1 block (or its transpose's) for the one shift s of ``factors``, block (n, k)."""
+    """(A - s I)^-1 block (or its transpose's) with the LU of ``factors`` (one shift s, or several
+    stacked), block (n, k) or (n,)."""
     solution, info = lapack.dgbtrs(factors.lu, _BANDWIDTH, _BANDWIDTH, block, factors.pivots,
                                    trans=transpose)
     if info != 0:

@@ -228,7 +228,7 @@ def test_the_fits_own_pchip_is_the_interpolant_a_bat_builds():
     be scipy's (the Bat's interpolant), the same arithmetic, so equal to round-off (a few ulps)."""
     from scipy.interpolate import PchipInterpolator
 
-    from batlab.reconstruct import _pchip_coefficients
+    from batlab.geometry import _pchip_coefficients
 
     rng = np.random.default_rng(7)
     profiles = [shape.profile() for shape in (bl.WoodBatShape(), bl.VAN_ZANDT_SHAPE, bl.MAPLE_SHAPE)]

@@ -19,11 +19,11 @@ from scipy.optimize import differential_evolution, minimize
 from .. import _validate as check
 from .._progress import progress
 from ..beam import slice_bat
-from ..geometry import SHAPE_BOUNDS, Bat, WoodBatShape
+from ..geometry import SHAPE_BOUNDS, Bat, WoodBatShape, _pchip_coefficients
 from ..impact import elastic_admittance
 from ..modes import NormalModes, _modes_near, modes_of, normal_modes
 from ..options import ModelOptions, accepts_old_keywords, resolve
-from ..reconstruct import _mass_properties, _pchip_coefficients
+from ..reconstruct import _mass_properties
 from ..recoil import SWINGS, Swing, _impact_limits, _q_factor, barrel_node, center_of_percussion, recoil_speed
 from ..units import inches_to_m
 from .objectives import SWING_PIVOT, _GRID_POINTS, _swing_about, sweet_spot_width, swing_about, width_within
