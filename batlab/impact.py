@@ -100,6 +100,8 @@ STING_WINDOW = (0.0, 6e-3)
 _FIVE_SLICE = check.frozen(np.array([5.0, 8.0, 9.0, 8.0, 5.0]) / 35.0)  # (9 - k^2)/35, Eq. (13)
 _SERIES_RADIUS = 2.0  # |x| below which phi_k(x) is summed as a Taylor series
 _SERIES_TERMS = 26  # 2^27/(27)! ~ 1e-20: the series is exact to round-off inside the radius
+#: 1/k! for k = 0 ... 40 (each math.factorial's, rounded once), for the series of phi_0 ... phi_14.
+_INVERSE_FACTORIALS = check.frozen(np.array([1.0 / math.factorial(k) for k in range(41)]))
 _GAUSS_NODES, _GAUSS_WEIGHTS = map(check.frozen, np.polynomial.legendre.leggauss(8))
 #: Legendre coefficients of the degree-7 interpolant through values at the 8 Gauss nodes.
 _LEGENDRE_FROM_NODES = check.frozen(np.linalg.inv(np.polynomial.legendre.legvander(_GAUSS_NODES, 7)))
@@ -267,11 +269,14 @@ def _weight_matrix(z: np.ndarray, at: np.ndarray, spread: str) -> np.ndarray:
     lower = np.clip(np.floor(position).astype(int), -1, n - 1)  # the slice centre below ``at``
     alpha = np.clip(position - lower, 0.0, 1.0)
     pad = half + 1  # padded index = slice index + pad
+    # the point's share alpha of the stencil centred on slice lower + 1 and 1 - alpha of the one on
+    # slice lower: column lower + j gets alpha s_(j-1) + (1 - alpha) s_j, j = -half ... half + 1
+    # (s_k the stencil, zero beyond it), one assignment for every point
+    shares = np.concatenate([[0.0], stencil, [0.0]])  # s_(j-1) for j = -half ... half + 2
+    columns = (lower + pad)[:, None] + np.arange(-half, half + 2)[None, :]
     padded = np.zeros((at.size, n + 2 * pad))
-    rows = np.arange(at.size)
-    for k, share in zip(range(-half, half + 1), stencil):
-        padded[rows, lower + k + pad] += (1.0 - alpha) * share
-        padded[rows, lower + 1 + k + pad] += alpha * share
+    padded[np.arange(at.size)[:, None], columns] = (alpha[:, None] * shares[None, :-1]
+                                                    + (1.0 - alpha)[:, None] * shares[None, 1:])
     weights = padded[:, pad:pad + n]
     on_bat = weights.sum(axis=1)
     cut = (padded[:, :pad] > 0.0).any(axis=1) | (padded[:, pad + n:] > 0.0).any(axis=1)
@@ -300,22 +305,37 @@ def _phi(order: int, x: np.ndarray) -> np.ndarray:
     Taylor series (Horner) inside abs(x) < 2; outside, the recurrence phi_{j+1} = (phi_j - 1/j!)/x from
     phi_0 = exp(x), which amplifies errors by at most 1/abs(x) < 1 per step.
     """
+    return _phis(order, order, x)[0]
+
+
+def _phis(low: int, high: int, x: np.ndarray) -> list[np.ndarray]:
+    """[phi_low(x), ..., phi_high(x)] (see :func:`_phi`), each the same to the last bit as
+    ``_phi(k, x)``: the orders share the test of abs(x), the exponential and the recurrence, which
+    passes through every lower order on its way to ``high``."""
     x = np.asarray(x, dtype=complex)
-    result = np.empty_like(x)
+    results = [np.empty_like(x) for _ in range(low, high + 1)]
     small = np.abs(x) < _SERIES_RADIUS
     if small.any():
         xs = x[small]
-        series = np.full_like(xs, 1.0 / math.factorial(_SERIES_TERMS + order))
+        # every order's Horner steps at once, one row each: coefficients[k, n] = 1/(n + order_k)!
+        coefficients = _INVERSE_FACTORIALS[np.arange(low, high + 1)[:, None]
+                                           + np.arange(_SERIES_TERMS + 1)[None, :]]
+        series = np.empty((high + 1 - low, xs.size), dtype=complex)
+        series[:] = coefficients[:, _SERIES_TERMS, None]
         for n in range(_SERIES_TERMS - 1, -1, -1):
-            series = series * xs + 1.0 / math.factorial(n + order)
-        result[small] = series
+            series = series * xs + coefficients[:, n, None]
+        for result, row in zip(results, series):
+            result[small] = row
     if not small.all():
-        xl = x[~small]
-        value = np.exp(xl)
-        for j in range(order):
+        large = ~small
+        xl = x[large]
+        value = np.exp(xl)  # phi_0
+        for j in range(high):
+            if j >= low:
+                results[j - low][large] = value  # phi_j
             value = (value - 1.0 / math.factorial(j)) / xl
-        result[~small] = value
-    return result
+        results[-1][large] = value
+    return results
 
 
 def _exponential_blend(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -333,7 +353,8 @@ def _parabolic_convolution(lam: np.ndarray, t: np.ndarray, tau: float) -> np.nda
     """I(t) = int_0^t g(s) e^{lam (t-s)} ds for Eq. (12)'s g, 0 <= t <= tau; shape (n_t, n_modes)."""
     u = (t / tau)[:, None]
     x = lam[None, :] * t[:, None]
-    return 6.0 * u**2 * _phi(2, x) - 12.0 * u**3 * _phi(3, x)
+    phi_2, phi_3 = _phis(2, 3, x)
+    return 6.0 * u**2 * phi_2 - 12.0 * u**3 * phi_3
 
 
 def _parabolic_rigid(t: np.ndarray, tau: float) -> tuple[np.ndarray, np.ndarray]:

@@ -975,6 +975,7 @@ def _refine_band(band: np.ndarray, values, right, left, free: bool):
     # A Rayleigh quotient w^T A v is computed with an error up to eps |w|^T |A| |v| <~ eps max row sum
     # of |A|: below 10 times that, a change of the shift is round-off, not progress.
     floor = 10.0 * np.finfo(float).eps * float(np.abs(band).sum(axis=0).max())
+    products = np.empty_like(right)  # A v of each mode's latest v, for the final check
     for _ in range(_MAX_ITERATIONS):
         if not active.size:
             break
@@ -983,7 +984,8 @@ def _refine_band(band: np.ndarray, values, right, left, free: bool):
             factors = _StackedLU(band, values[active[chunk]])
             v[:, chunk] = factors.solve(right[:, active[chunk]].T).T
             w[:, chunk] = factors.solve(left[:, active[chunk]].T, transpose=True).T
-        shifts = np.einsum("ij,ij->j", w, _band_matvec(band, v)) / np.einsum("ij,ij->j", w, v)
+        products[:, active] = _band_matvec(band, v)
+        shifts = np.einsum("ij,ij->j", w, products[:, active]) / np.einsum("ij,ij->j", w, v)
         change = np.abs(shifts - values[active])
         values[active], right[:, active], left[:, active] = shifts, v, w
         # Done when the shift has stopped moving: the step just taken at the old shift shrank every
@@ -999,7 +1001,7 @@ def _refine_band(band: np.ndarray, values, right, left, free: bool):
         converged = ((change <= 1e-12 * np.abs(shifts) + floor)
                      | (change <= gaps * np.maximum(1e-12, 0.1 * floor / gaps) ** (2.0 / 3.0)))
         active = active[~converged]
-    _check_refined(band, values[first:], right[:, first:])
+    _check_refined(band, values[first:], right[:, first:], products[:, first:])
     return values, right, left
 
 
@@ -1014,9 +1016,10 @@ def _gaps(values: np.ndarray, first: int) -> np.ndarray:
     return np.minimum(elastic - below, above - elastic)
 
 
-def _check_refined(band, values, right) -> None:
-    """Refined eigenpairs must be eigenpairs, and distinct (no two Ritz values on one mode)."""
-    residual = np.abs(_band_matvec(band, right) - right * values[None, :]).max(axis=0)
+def _check_refined(band, values, right, products) -> None:
+    """Refined eigenpairs must be eigenpairs, and distinct (no two Ritz values on one mode);
+    ``products`` is A right (band times each column, as the refinement computed it)."""
+    residual = np.abs(products - right * values[None, :]).max(axis=0)
     if np.any(residual > 1e-8 * np.abs(values) + _round_off(band)):
         raise _NotConverged(f"residual {residual.max():.3g}")
     gaps = np.diff(values)

@@ -430,6 +430,19 @@ def test_an_infeasible_design_scores_above_every_feasible_one(paper_shape, budge
     assert any("moment of inertia" in text for text in heavy.violations)
 
 
+def test_an_evaluation_keeps_the_modes_its_objective_was_computed_from(paper_shape, budget):
+    """The modes of a feasible evaluation are the fresh modes of its bat (the same solve); an
+    infeasible design computes none."""
+    for objective, count in (("width", 20), ("node-cop", 3)):
+        result = design.evaluate_design(paper_shape, objective, budget=budget)
+        fresh = bl.normal_modes(result.bat, 75, count)
+        assert result.modes.n_modes == count and result.modes.bat is result.bat
+        np.testing.assert_array_equal(result.modes.frequencies_hz, fresh.frequencies_hz)
+    heavy = design.evaluate_design(dataclasses.replace(paper_shape, barrel_radius=0.0345), "width",
+                                   budget=budget)
+    assert not heavy.feasible and heavy.modes is None
+
+
 def test_a_bottle_shaped_handle_breaks_a_monotone_budget(paper_shape, budget):
     bottle = dataclasses.replace(paper_shape, handle_radius=0.016, taper_start_radius=0.0143)
     result = design.evaluate_design(bottle, "node-cop", budget=budget)
@@ -459,9 +472,12 @@ def test_the_widest_sweet_spot_design_keeps_the_budget_and_beats_the_start(paper
     assert result.value > result.start_value
     assert result.improvement == pytest.approx(result.value - result.start_value, rel=1e-12)
     check = design.sweet_spot_width(result.bat, design.swing_about(result.bat), )
-    # the result's bat re-evaluated: the same computation, round-off only
+    # the result's bat re-evaluated with fresh modes: the same computation, round-off only (the
+    # result reports the search's own width, from modes refined from a neighbour's)
     assert result.sweet_spot_width == pytest.approx(check, rel=1e-12)
     assert result.value == pytest.approx(check, rel=1e-12)
+    assert result.node == pytest.approx(bl.barrel_node(bl.normal_modes(result.bat, 75, 20), 3),
+                                        rel=1e-12)
 
 
 def test_warm_started_modes_of_an_optimisation_are_the_fresh_modes(paper_shape, budget, monkeypatch):

@@ -123,6 +123,22 @@ def test_arrays_are_read_only_copies_and_replace_revalidates():
         dataclasses.replace(bat, youngs_modulus=-1.0)
 
 
+@pytest.mark.parametrize("on_grid", [False, True])
+def test_a_shape_profile_is_the_grid_and_the_corners_each_once(on_grid):
+    """WoodBatShape.profile: every 2 mm point and every corner, strictly increasing; a corner that
+    falls on a grid point (exactly, in floating point) is not repeated."""
+    shape = bl.WoodBatShape()
+    grid = np.linspace(0.0, shape.length, int(math.ceil(shape.length / 0.002)) + 1)
+    ends = (grid[150], grid[280]) if on_grid else (grid[150] + 7e-4, grid[280] + 3e-4)
+    shape = dataclasses.replace(shape, taper_start=float(ends[0]), taper_end=float(ends[1]))
+    z, radius = shape.profile()
+    corners = [shape.knob_length, shape.taper_start, shape.taper_end, shape.length - shape.end_length]
+    np.testing.assert_array_equal(z, np.union1d(grid, corners))
+    assert np.all(np.diff(z) > 0.0)
+    assert np.isin([shape.taper_start, shape.taper_end], grid).all() == on_grid
+    np.testing.assert_array_equal(radius, shape.radius(z))
+
+
 def test_the_unchecked_constructor_of_batlabs_hot_paths_builds_the_same_bat():
     """Bat._of_checked_solid_profile (the designer's, for valid shapes) against Bat.from_profile:
     the same arrays, interpolants, mass properties and slices, exactly (the same arithmetic), and as

@@ -432,6 +432,18 @@ def test_reciprocity(consistent_modes, spread):
     assert np.max(np.abs(at_a - at_b)) < 1e-12 * np.max(np.abs(at_a))
 
 
+def test_the_phi_functions_computed_together_are_each_computed_alone():
+    """impact._phis shares the exponential and the recurrence between orders: each order must be
+    _phi's to the last bit, inside and outside the series' radius (|x| < 2) and on its edge."""
+    from batlab.impact import _phi, _phis
+    x = np.concatenate([np.linspace(-3.0, 0.0, 13) + 1j * np.linspace(0.0, 40.0, 13),
+                        [2.0j, -2.0 + 0j, -1e-9 + 1e-9j, 0j, -150.0 + 900.0j]])
+    for low, high in ((0, 3), (2, 3), (1, 1)):
+        together = _phis(low, high, x.reshape(3, 6))
+        for order, values in zip(range(low, high + 1), together):
+            np.testing.assert_array_equal(values, _phi(order, x.reshape(3, 6)))
+
+
 def test_spatial_weights_are_eq13_and_move_smoothly():
     z = (np.arange(75) + 0.5) * 0.864 / 75
     centre = spatial_weights(z, z[40])

@@ -150,6 +150,9 @@ class DesignEvaluation:
     score : float
         What the optimiser minimises: -width or abs(node - cop) (< 1 m), or 1 + the total relative
         violation for an infeasible design.
+    modes : batlab.NormalModes or None
+        The modes the objective was computed from (``options.n_modes`` of them for "width", 3 for
+        "node-cop"); None when the objective was not computed (an infeasible design).
     """
 
     shape: WoodBatShape | None
@@ -158,6 +161,7 @@ class DesignEvaluation:
     violations: tuple[str, ...]
     value: float
     score: float
+    modes: NormalModes | None = None
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -273,11 +277,12 @@ def _evaluate(parameters: dict, settings: _Settings, warm: _WarmStart | None = N
     if amount > 0.0:  # inside an optimisation (warm) the bat of a rejected design is not built
         return _infeasible(shape, bat, violations, amount)
     try:
-        value = _objective_value(bat, properties, settings, warm)
+        value, modes = _objective_value(bat, properties, settings, warm)
     except ValueError as error:  # e.g. a centre of percussion beyond the barrel end
         return _infeasible(shape, bat, (str(error),), 1.0)
     score = -value if settings.objective == "width" else value
-    return DesignEvaluation(shape=shape, bat=bat, feasible=True, violations=(), value=value, score=score)
+    return DesignEvaluation(shape=shape, bat=bat, feasible=True, violations=(), value=value, score=score,
+                            modes=modes)
 
 
 class _WarmStart:
@@ -370,18 +375,19 @@ def _checked_bat(shape: WoodBatShape, settings: _Settings, *, build: bool = True
     return bat, properties, violations, amount
 
 
-def _objective_value(bat: Bat, properties, settings: _Settings, warm: _WarmStart | None = None) -> float:
+def _objective_value(bat: Bat, properties, settings: _Settings,
+                     warm: _WarmStart | None = None) -> tuple[float, NormalModes]:
     """abs(node - cop) or the sweet-spot width of ``bat``, m, as :func:`node_cop_distance` and
     :func:`sweet_spot_width` (with :func:`swing_about`) compute them, from the bat's mass properties
     (M, z_cm, I_cm) computed once: the elastic exit speed is Eq. (26) (:func:`batlab.recoil_speed`)
-    with the admittance of the modes (:func:`batlab.impact.elastic_admittance`)."""
+    with the admittance of the modes (:func:`batlab.impact.elastic_admittance`); and those modes."""
     mass, centre, inertia = properties
     options = settings.options
     count = 3 if settings.objective == "node-cop" else options.n_modes
     modes = _modes(bat, count, settings, warm)
     if settings.objective == "node-cop":
         return abs(barrel_node(modes, 3) - _center_of_percussion(mass, centre, inertia, bat.length,
-                                                                 settings.cop_pivot))
+                                                                 settings.cop_pivot)), modes
     swing = _swing_about(centre, settings.swing, settings.swing_pivot)
     at = np.linspace(centre, _impact_limits(modes, options.spread)[1], _GRID_POINTS)
     admittance = elastic_admittance(modes, at, contact_time=swing.contact_time,
@@ -389,7 +395,7 @@ def _objective_value(bat: Bat, properties, settings: _Settings, warm: _WarmStart
                                     decay_rate=options.decay_rate, n_modes=count,
                                     pulse=options.pulse, spread=options.spread)
     speeds = recoil_speed(at - centre, admittance, swing, bat_mass=mass, moment_of_inertia=inertia)
-    return width_within(at, speeds, settings.fraction)
+    return width_within(at, speeds, settings.fraction), modes
 
 
 def _modes(bat: Bat, count: int, settings: _Settings, warm: _WarmStart | None) -> NormalModes:
@@ -567,10 +573,13 @@ def design_bat(objective: str = "width", *, start: WoodBatShape, budget: Budget,
         _run(method, tracker, start_u, seed, limit)
     best = tracker.best
     options = settings.options
-    node_modes = normal_modes(best.bat, options.n_slices, options.n_modes, scheme=options.scheme,
-                              sampling=options.sampling)
-    width = sweet_spot_width(best.bat, swing_about(best.bat, swing, swing_pivot), fraction=fraction,
-                             modes=node_modes, options=options)
+    if objective == "width":  # the search computed the best design's width and its modes
+        node_modes, width = best.modes, best.value
+    else:
+        node_modes = normal_modes(best.bat, options.n_slices, options.n_modes, scheme=options.scheme,
+                                  sampling=options.sampling)
+        width = sweet_spot_width(best.bat, swing_about(best.bat, swing, swing_pivot), fraction=fraction,
+                                 modes=node_modes, options=options)
     improvement = best.value - first.value if objective == "width" else first.value - best.value
     return BatDesign(objective=objective, method=method, seed=seed, max_evaluations=limit,
                      evaluations=tracker.count, free=free,
