@@ -302,7 +302,7 @@ def _check_impact_points(z: np.ndarray, at: np.ndarray, half: int, spread: str) 
 def _phi(order: int, x: np.ndarray) -> np.ndarray:
     """phi_k(x) = sum_n x^n/(n + k)! for complex x with Re x <= 0, accurate for any abs(x).
 
-    Taylor series (Horner) inside abs(x) < 2; outside, the recurrence phi_{j+1} = (phi_j - 1/j!)/x from
+    Taylor series inside abs(x) < 2; outside, the recurrence phi_{j+1} = (phi_j - 1/j!)/x from
     phi_0 = exp(x), which amplifies errors by at most 1/abs(x) < 1 per step.
     """
     return _phis(order, order, x)[0]
@@ -310,22 +310,22 @@ def _phi(order: int, x: np.ndarray) -> np.ndarray:
 
 def _phis(low: int, high: int, x: np.ndarray) -> list[np.ndarray]:
     """[phi_low(x), ..., phi_high(x)] (see :func:`_phi`), each the same to the last bit as
-    ``_phi(k, x)``: the orders share the test of abs(x), the exponential and the recurrence, which
-    passes through every lower order on its way to ``high``."""
+    ``_phi(k, x)``: the orders share the test of abs(x), the powers of the series, the exponential
+    and the recurrence, which passes through every lower order on its way to ``high``."""
     x = np.asarray(x, dtype=complex)
     results = [np.empty_like(x) for _ in range(low, high + 1)]
     small = np.abs(x) < _SERIES_RADIUS
     if small.any():
         xs = x[small]
-        # every order's Horner steps at once, one row each: coefficients[k, n] = 1/(n + order_k)!
+        powers = np.empty((xs.size, _SERIES_TERMS + 1), dtype=complex)  # x^0 ... x^T, T = terms
+        powers[:, 0], powers[:, 1:] = 1.0, xs[:, None]
+        np.cumprod(powers, axis=1, out=powers)
+        # coefficients[k, n] = 1/(n + k-th order)!: every order's series in one product
         coefficients = _INVERSE_FACTORIALS[np.arange(low, high + 1)[:, None]
                                            + np.arange(_SERIES_TERMS + 1)[None, :]]
-        series = np.empty((high + 1 - low, xs.size), dtype=complex)
-        series[:] = coefficients[:, _SERIES_TERMS, None]
-        for n in range(_SERIES_TERMS - 1, -1, -1):
-            series = series * xs + coefficients[:, n, None]
-        for result, row in zip(results, series):
-            result[small] = row
+        series = powers @ coefficients.T
+        for k, result in enumerate(results):
+            result[small] = series[:, k]
     if not small.all():
         large = ~small
         xl = x[large]

@@ -432,6 +432,32 @@ def test_reciprocity(consistent_modes, spread):
     assert np.max(np.abs(at_a - at_b)) < 1e-12 * np.max(np.abs(at_a))
 
 
+def test_phi_functions_match_their_definition_in_high_precision():
+    """phi_k(x) = (e^x - sum_{j<k} x^j/j!)/x^k (mpmath, 80 digits: at |x| = 1e-9 the difference
+    cancels 9 k digits) inside and outside the series'
+    radius. Bounds, absolute: the series (|x| < 2) sums 27 terms c_n x^n, each with at most ~n + 2
+    roundings (the powers by repeated products), so errs by <= 30 eps sum |c_n x^n| = 30 eps
+    phi_k(|x|); the recurrence adds about 4 eps (|phi_j| + 1/j!) <= 8 eps a step and divides earlier
+    errors by |x| >= 2, so errs by <= 8 (k + 1) eps (|phi_j(x)| <= 1/j! for Re x <= 0)."""
+    from batlab.impact import _phi
+
+    def exact(k, x):
+        with mpmath.workdps(80):
+            x = mpmath.mpc(x)
+            if x == 0:
+                return complex(1 / mpmath.factorial(k))
+            return complex((mpmath.exp(x) - sum(x**j / mpmath.factorial(j) for j in range(k))) / x**k)
+
+    points = [0.0, -1e-9 + 1e-9j, -0.5, 1.5j, -1.2 + 1.5j, -1.999, 1.9999j, -2.0, 2.0j, -0.3 + 2.5j,
+              -7.0 + 40.0j, -150.0 + 900.0j]
+    for k in range(5):
+        values = _phi(k, np.array(points))
+        for x, value in zip(points, values):
+            size = abs(x)
+            bound = 30 * EPS * exact(k, size).real if size < 2 else 8 * (k + 1) * EPS
+            assert abs(value - exact(k, x)) <= bound, (k, x)
+
+
 def test_the_phi_functions_computed_together_are_each_computed_alone():
     """impact._phis shares the exponential and the recurrence between orders: each order must be
     _phi's to the last bit, inside and outside the series' radius (|x| < 2) and on its edge."""
