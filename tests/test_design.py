@@ -438,6 +438,7 @@ def test_an_evaluation_keeps_the_modes_its_objective_was_computed_from(paper_sha
         fresh = bl.normal_modes(result.bat, 75, count)
         assert result.modes.n_modes == count and result.modes.bat is result.bat
         np.testing.assert_array_equal(result.modes.frequencies_hz, fresh.frequencies_hz)
+        assert "modes" not in repr(result)  # a printed evaluation stays a few lines, not the arrays
     heavy = design.evaluate_design(dataclasses.replace(paper_shape, barrel_radius=0.0345), "width",
                                    budget=budget)
     assert not heavy.feasible and heavy.modes is None

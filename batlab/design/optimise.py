@@ -161,7 +161,7 @@ class DesignEvaluation:
     violations: tuple[str, ...]
     value: float
     score: float
-    modes: NormalModes | None = None
+    modes: NormalModes | None = dataclasses.field(default=None, repr=False)  # its arrays: too long
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
