@@ -100,7 +100,8 @@ STING_WINDOW = (0.0, 6e-3)
 _FIVE_SLICE = check.frozen(np.array([5.0, 8.0, 9.0, 8.0, 5.0]) / 35.0)  # (9 - k^2)/35, Eq. (13)
 _SERIES_RADIUS = 2.0  # |x| below which phi_k(x) is summed as a Taylor series
 _SERIES_TERMS = 26  # 2^27/(27)! ~ 1e-20: the series is exact to round-off inside the radius
-#: 1/k! for k = 0 ... 40 (each math.factorial's, rounded once), for the series of phi_0 ... phi_14.
+#: 1/k! for k = 0 ... 40 (each math.factorial's, rounded once): the phi recurrence's and the
+#: series' of phi_0 ... phi_14.
 _INVERSE_FACTORIALS = check.frozen(np.array([1.0 / math.factorial(k) for k in range(41)]))
 _GAUSS_NODES, _GAUSS_WEIGHTS = map(check.frozen, np.polynomial.legendre.leggauss(8))
 #: Legendre coefficients of the degree-7 interpolant through values at the 8 Gauss nodes.
@@ -333,7 +334,7 @@ def _phis(low: int, high: int, x: np.ndarray) -> list[np.ndarray]:
         for j in range(high):
             if j >= low:
                 results[j - low][large] = value  # phi_j
-            value = (value - 1.0 / math.factorial(j)) / xl
+            value = (value - _INVERSE_FACTORIALS[j]) / xl
         results[-1][large] = value
     return results
 
